@@ -24,6 +24,11 @@ spectrum refreshing 4 times a second) is shown on the current Qt platform
 - the machine: a probe process beside the view (0.3 ms of work, then a 5 ms sleep,
   over and over) counts how often this machine runs or wakes a thread more than
   20 ms late, per minute. The view's redraw timer is woken by the same machine.
+  The samples slower than 50 ms are set against the probe's rounds more than 10 ms
+  late: the share of them whose way from arrival to screen overlapped such a stall
+  of the other process, the same share with the probe's stalls moved 3 s later (the
+  level of chance), and the p99 of the samples whose way overlapped none of the
+  stalls (and, again as the level of chance, none of the stalls moved 3 s later).
 
 Prints ``name<TAB>value<TAB>unit<TAB>target`` lines. Usage:
 ``QT_QPA_PLATFORM=offscreen .venv/bin/python bench/bench_live.py [--seconds 60]
@@ -97,17 +102,21 @@ import sys, time
 end = time.monotonic() + float(sys.argv[1])
 n = late = 0
 worst = 0.0
+stalls = []
 while time.monotonic() < end:
     t0 = time.monotonic()
     while time.monotonic() - t0 < 0.0003:  # 0.3 ms of work
         pass
     t1 = time.monotonic()
     time.sleep(0.005)
-    late_s = (t1 - t0 - 0.0003) + (time.monotonic() - t1 - 0.005)
+    t2 = time.monotonic()
+    late_s = (t1 - t0 - 0.0003) + (t2 - t1 - 0.005)
     n += 1
     late += late_s > 0.02
     worst = max(worst, late_s)
-print(n, late, worst, flush=True)
+    if late_s > 0.01 and len(stalls) < 100000:
+        stalls.append(f"{t0:.6f}:{t2:.6f}")
+print(n, late, worst, ",".join(stalls) or "-", flush=True)
 """
 
 
@@ -117,7 +126,9 @@ class StallProbe:
 
     It stands beside the live view's figures: the view's redraw timer and reader are
     woken by the same machine. Its CPU is not the application's, and it hardly loads
-    the machine (about 6 % of a core).
+    the machine (about 6 % of a core). It also reports when its rounds were more than
+    10 ms late (``time.monotonic()``, the same clock as the view's in every process),
+    so that the view's slow samples can be set against the machine's stalls.
     """
 
     def __init__(self, seconds: float) -> None:
@@ -127,11 +138,63 @@ class StallProbe:
             [sys.executable, "-c", STALL_PROBE, str(seconds)], stdout=subprocess.PIPE, text=True
         )
 
-    def result(self) -> tuple[int, int, float]:
-        """(rounds run, rounds over 20 ms late, the latest, s)."""
+    def result(self) -> tuple[int, int, float, np.ndarray]:
+        """(rounds run, rounds over 20 ms late, the latest, s, and the (start, end)
+        monotonic times of every round over 10 ms late, s, shape (k, 2))."""
         out, _ = self.proc.communicate(timeout=60)
-        rounds, late, worst = out.split()
-        return int(rounds), int(late), float(worst)
+        rounds, late, worst, stalls = out.split()
+        spans = [] if stalls == "-" else stalls.split(",")
+        pairs = [tuple(map(float, x.split(":"))) for x in spans]
+        return int(rounds), int(late), float(worst), np.array(pairs, dtype=float).reshape(-1, 2)
+
+
+class WayLog:
+    """Each batch of samples shown: (arrival, end of the paint that showed it, count),
+    in arrays allocated up front (``capacity`` batches) so that the resident set the
+    benchmark reports stays the application's. Filled while measuring; set against
+    the stall probe's late rounds at the end."""
+
+    def __init__(self, capacity: int) -> None:
+        # Filled with NaN now, so that the pages are touched before memory is measured.
+        self.data = np.full((capacity, 3), np.nan)
+        self.n = 0
+        self.overflowed = False
+
+    def add(self, hosts_s: np.ndarray, drawn_s: float) -> None:
+        arrivals, counts = np.unique(hosts_s, return_counts=True)
+        k = arrivals.size
+        if self.n + k > self.data.shape[0]:
+            self.overflowed = True
+            return
+        rows = self.data[self.n : self.n + k]
+        rows[:, 0], rows[:, 1], rows[:, 2] = arrivals, drawn_s, counts
+        self.n += k
+
+    def over(self, threshold_s: float, stalls: np.ndarray, shift_s: float = 0.0) -> tuple[int, int]:
+        """(samples slower than ``threshold_s``, those of them whose way from arrival
+        to screen overlapped one of ``stalls`` shifted by ``shift_s``)."""
+        arrival, drawn, count = self.data[: self.n].T
+        slow = drawn - arrival > threshold_s
+        caught = self.caught(stalls, shift_s)
+        return int(count[slow].sum()), int(count[slow & caught].sum())
+
+    def caught(self, stalls: np.ndarray, shift_s: float = 0.0) -> np.ndarray:
+        """Per batch: did its way from arrival to screen overlap one of ``stalls``?"""
+        arrival, drawn = self.data[: self.n, 0], self.data[: self.n, 1]
+        hit = np.zeros(self.n, dtype=bool)
+        for s0, s1 in stalls + shift_s:
+            hit |= (arrival < s1) & (drawn > s0)
+        return hit
+
+    def percentile_ms(self, q: float, keep: np.ndarray) -> float:
+        """Sample-weighted percentile of the latency of the batches in ``keep``, ms."""
+        arrival, drawn, count = self.data[: self.n][keep].T
+        if count.sum() == 0:
+            return float("nan")
+        lat = drawn - arrival
+        order = np.argsort(lat)
+        cum = np.cumsum(count[order])
+        return float(lat[order][np.searchsorted(cum, q / 100.0 * cum[-1])] * 1e3)
 
 
 class Histogram:
@@ -211,6 +274,7 @@ def main() -> int:
     # It is known only at the end, so the board figures are binned against the value
     # it had when measuring began and shifted by the difference afterwards.
     from_arrival = Histogram()
+    ways = WayLog(capacity=int(args.seconds * 500) + 1000)
     from_board = Histogram()
     frame_gaps = Histogram(lo_s=0.0)
     host_minus_board = [float("inf")]  # running minimum, s
@@ -237,6 +301,7 @@ def main() -> int:
         last_frame[0] = drawn
         if hosts.size:
             from_arrival.add(drawn - hosts)
+            ways.add(hosts, drawn)
         if same:
             from_board.add(drawn - boards - board_ref[0])
 
@@ -330,7 +395,7 @@ def main() -> int:
         ("live_seconds_measured", f"{wall:.1f}", "s", "-"),
     ]
     if probe[0] is not None:
-        rounds, late, worst = probe[0].result()
+        rounds, late, worst, stalls = probe[0].result()
         rows.append(("machine_late_wakeups_per_min", f"{60.0 * late / wall:.1f}", "/min", "-"))
         rows.append(("machine_latest_wakeup_ms", f"{worst * 1e3:.0f}", "ms", "-"))
         print(
@@ -338,6 +403,26 @@ def main() -> int:
             f"over 20 ms late, the latest by {worst * 1e3:.0f} ms",
             flush=True,
         )
+        if not ways.overflowed and ways.n:
+            # The slow samples set against the probe's stalls (its rounds over 10 ms late):
+            # how many were on their way while another process was held up too, and, as
+            # the level of chance, how many with the probe's stalls moved 3 s later.
+            slow, caught = ways.over(0.05, stalls)
+            _, by_chance = ways.over(0.05, stalls, shift_s=3.0)
+            total = from_arrival.counts.sum()
+            clear = ~ways.caught(stalls)
+            pct = 100.0 * slow / total if total else float("nan")
+            share = 100.0 * caught / slow if slow else float("nan")
+            chance = 100.0 * by_chance / slow if slow else float("nan")
+            rows.append(("live_latency_over_50ms_pct", f"{pct:.2f}", "% of samples", "< 1"))
+            rows.append(("live_slow_samples_in_machine_stall_pct", f"{share:.0f}", "%", "-"))
+            rows.append(("live_slow_samples_in_shifted_stall_pct", f"{chance:.0f}", "%", "-"))
+            clear_by_chance = ~ways.caught(stalls, shift_s=3.0)
+            for name, keep in (
+                ("live_latency_p99_clear_of_stalls_ms", clear),
+                ("live_latency_p99_clear_of_shifted_stalls_ms", clear_by_chance),
+            ):
+                rows.append((name, f"{ways.percentile_ms(99, keep):.1f}", "ms", "-"))
     if rig is not None:
         rig_pct = 100.0 * (marks["rig_cpu_end"] - marks["rig_cpu"]) / wall
         rows.append(("live_rig_process_cpu_percent", f"{rig_pct:.1f}", "% of one core", "-"))

@@ -122,7 +122,7 @@ def main() -> int:
     link.close()
     wall = float(marks["wall_end"]) - float(marks["wall"])  # type: ignore[arg-type]
     cpu = float(marks["cpu_end"]) - float(marks["cpu"])  # type: ignore[arg-type]
-    _, late, _ = marks["probe"].result()  # type: ignore[union-attr]
+    _, late, _, _ = marks["probe"].result()  # type: ignore[union-attr]
     p50, p99 = latency.percentiles_ms((50, 99))
     for row in (
         ("feeder_redraws_per_s", f"{frames[0] / wall:.1f}", "redraws/s", "-"),

@@ -7,12 +7,21 @@ Layout of a session folder::
                             meta, file, sha256), overrides, step outcomes
     captures/0001_six_face_x_p.npz   raw arrays of one capture (acc_raw, gyr_raw,
                             t_s, temp_raw, ref_angle_deg), dtypes kept
+    noise_check.npz         the noise check's samples at rest (``records``: the
+                            link's ring records), when one was run; its summary,
+                            time and checksum are in the manifest
 
 Every capture submitted is kept, accepted or not: rejected ones with their
 reason, replaced or redone ones as ``superseded``. Each write is atomic (temp
 file + ``os.replace``), capture file first, manifest last, so a crash leaves the
 previous consistent session. :func:`recompute` rebuilds the calibration from
 the accepted captures, identical to the last bit to the one computed live.
+
+The noise check is not a calibration step (nothing is fitted from it), but it is
+kept with the session so that a resumed calibration does not have to run it
+again. A noise check file that is missing or damaged does not stop a session
+from loading: the check is dropped and :attr:`Session.noise_check_problem` says
+why.
 """
 
 from __future__ import annotations
@@ -54,6 +63,26 @@ FORMAT_VERSION = 1
 MANIFEST = "session.json"
 
 ACCEPTED, REJECTED, SUPERSEDED = "accepted", "rejected", "superseded"
+NOISE_FILE = "noise_check.npz"
+
+
+@dataclass(frozen=True)
+class NoiseCheck:
+    """The noise check kept with a session.
+
+    Attributes:
+        records: The samples recorded at rest (the link's ring records, a structured
+            array: raw counts, ``t_s`` in s, host times; dtypes kept).
+        summary: The figures shown for them (JSON values: noise per axis, lines,
+            warnings), as the wizard computed them.
+        measured_utc: When the check was run (ISO 8601, UTC).
+        sha256: Checksum of :data:`NOISE_FILE` as written.
+    """
+
+    records: np.ndarray
+    summary: Mapping[str, Any]
+    measured_utc: str
+    sha256: str = ""
 
 
 @dataclass(frozen=True)
@@ -97,11 +126,15 @@ class Session:
         info: CalibrationInfo,
         path: Path | None = None,
         records: list[CaptureRecord] | None = None,
+        noise_check: NoiseCheck | None = None,
     ):
         self._procedure = procedure
         self.info = info
         self.path = path
         self._records: list[CaptureRecord] = list(records or [])
+        self._noise: NoiseCheck | None = noise_check
+        self.noise_check_problem: str | None = None
+        """Why a saved noise check was dropped on loading (None when it was not)."""
 
     # ------------------------------------------------------------------ creation
     @classmethod
@@ -151,6 +184,7 @@ class Session:
         except (KeyError, TypeError, ValueError) as exc:
             raise SchemaError(f"missing or invalid: {exc}", field="/", path=manifest_path) from None
         records = [_load_record(folder, i, e) for i, e in enumerate(entries)]
+        noise, noise_problem = _load_noise(folder, doc.get("noise_check"))
         captures: dict[StepId, dict[str, Capture]] = {s: {} for s in plan.step_ids}
         for r in records:
             if r.status != ACCEPTED:
@@ -169,7 +203,9 @@ class Session:
             raise CorruptFileError(
                 f"an accepted capture does not pass its checks again: {exc}", path=folder
             ) from None
-        return cls(procedure, info, folder, records)
+        session = cls(procedure, info, folder, records, noise)
+        session.noise_check_problem = noise_problem
+        return session
 
     # ------------------------------------------------------------------ state
     @property
@@ -183,6 +219,31 @@ class Session:
     def calibration(self) -> Calibration:
         """The calibration of the accepted captures (raises until every step is done)."""
         return self._procedure.calibration(self.info)
+
+    @property
+    def noise_check(self) -> NoiseCheck | None:
+        """The noise check kept with the session, if one was run (and could be read)."""
+        return self._noise
+
+    def set_noise_check(self, records: np.ndarray, summary: Mapping[str, Any]) -> NoiseCheck:
+        """Keep a noise check (replacing any earlier one); written at once with a folder.
+
+        Args:
+            records: The samples at rest, a structured array without object fields.
+            summary: Its figures, JSON values only.
+
+        Raises:
+            CaptureError: ``records`` is not a structured array of plain values.
+        """
+        records = np.asarray(records)
+        if records.dtype.names is None or records.dtype.hasobject or records.ndim != 1:
+            raise CaptureError("a noise check needs a 1-D structured array of samples")
+        self._noise = NoiseCheck(records.copy(), dict(summary), utc_now())
+        self.noise_check_problem = None
+        if self.path is not None:
+            self._write_noise()
+            self._save_manifest()
+        return self._noise
 
     # ------------------------------------------------------------------ changes
     def submit(self, capture: Capture, *, replace: bool = False) -> StepOutcome:
@@ -236,8 +297,20 @@ class Session:
         self.path.mkdir(parents=True, exist_ok=True)
         for i in range(len(self._records)):
             self._write_capture(i)
+        if self._noise is not None and not (
+            self._noise.sha256 and (self.path / NOISE_FILE).exists()
+        ):
+            self._write_noise()
         self._save_manifest()
         return self.path
+
+    def _write_noise(self) -> None:
+        assert self.path is not None and self._noise is not None  # noqa: S101 - callers check
+        buf = io.BytesIO()
+        np.savez_compressed(buf, records=self._noise.records)
+        data = buf.getvalue()
+        write_bytes_atomic(self.path / NOISE_FILE, data)
+        self._noise = dc_replace(self._noise, sha256=hashlib.sha256(data).hexdigest())
 
     def _add_record(self, record: CaptureRecord) -> None:
         """Keep a record; with a folder, write its capture file, then the manifest."""
@@ -289,6 +362,15 @@ class Session:
                 {"step": str(s), "status": str(o.status), "message": o.message}
                 for s, o in outcomes.items()
             ],
+            "noise_check": None
+            if self._noise is None
+            else {
+                "file": NOISE_FILE,
+                "measured_utc": self._noise.measured_utc,
+                "samples": int(self._noise.records.shape[0]),
+                "summary": dict(self._noise.summary),
+                "sha256": self._noise.sha256,
+            },
         }
 
     def _save_manifest(self) -> None:
@@ -340,6 +422,34 @@ def _load_record(folder: Path, i: int, e: Mapping[str, Any]) -> CaptureRecord:
     return CaptureRecord(
         index, capture, status, e.get("reason"), e.get("error_type"), str(e["sha256"])
     )
+
+
+def _load_noise(folder: Path, entry: Any) -> tuple[NoiseCheck | None, str | None]:
+    """The saved noise check, or (None, why it was dropped); no entry is (None, None)."""
+    if entry is None:
+        return None, None
+    try:
+        file = str(entry["file"])
+        summary = dict(entry["summary"])
+        measured = str(entry["measured_utc"])
+        sha = str(entry["sha256"])
+    except (KeyError, TypeError, ValueError) as exc:
+        return None, f"the noise check's entry in {MANIFEST} is invalid ({exc})"
+    p = folder / file
+    try:
+        data = p.read_bytes()
+    except OSError:
+        return None, f"the noise check file {file} is missing"
+    if hashlib.sha256(data).hexdigest() != sha:
+        return None, f"the noise check file {file} does not match its checksum"
+    try:
+        with np.load(io.BytesIO(data), allow_pickle=False) as z:
+            records = z["records"]
+    except (zipfile.BadZipFile, EOFError, ValueError, OSError, KeyError) as exc:
+        return None, f"the noise check file {file} cannot be read ({exc})"
+    if records.dtype.names is None or records.ndim != 1:
+        return None, f"the noise check file {file} holds no samples"
+    return NoiseCheck(records, summary, measured, sha), None
 
 
 def recompute(session: Session | str | Path) -> Calibration:

@@ -277,10 +277,12 @@ class WizardContext(QObject):
         if self.session is None:
             return
         old = self.session
-        keep = [s for s in self.plan.step_ids
-                if str(s) not in drop and s in old.procedure.plan.step_ids]
-        captures = {s: dict(old.procedure.captures(s)) if s in keep else {}
-                    for s in self.plan.step_ids}
+        keep = [
+            s for s in self.plan.step_ids if str(s) not in drop and s in old.procedure.plan.step_ids
+        ]
+        captures = {
+            s: dict(old.procedure.captures(s)) if s in keep else {} for s in self.plan.step_ids
+        }
         overrides = {s: o for s, o in old.procedure.overrides.items() if s in keep}
         kept = {str(s) for s in keep}
         records = [
@@ -290,7 +292,9 @@ class WizardContext(QObject):
             for r in old.records
         ]
         procedure = Procedure.restore(self.plan, old.procedure.config, captures, overrides)
-        self.session = Session(procedure, self._with_notes(old.info), old.path, records)
+        self.session = Session(
+            procedure, self._with_notes(old.info), old.path, records, old.noise_check
+        )
         if self.session.path is not None:
             self.session.save()
         self.steps = SessionSteps(self.session)
@@ -324,6 +328,10 @@ class WizardContext(QObject):
                 self.session = Session.load(folder)
                 self.plan = self.session.procedure.plan
                 self.resumed = True
+                if self.session.noise_check is not None:
+                    self.noise_summary = dict(self.session.noise_check.summary)
+                elif self.session.noise_check_problem:
+                    self.log(f"saved noise check dropped: {self.session.noise_check_problem}")
             except CalibrationError as exc:
                 self.log(f"saved session not resumed: {exc}")
             else:
@@ -438,8 +446,10 @@ class WizardContext(QObject):
 
         shift = float(last_motor_pos) * DEG_PER_MICROSTEP
         self.motor_zero_deg += shift
-        self.log(f"board restarted: motor zero moved by {shift:+.3f} deg "
-                 f"(now {self.motor_zero_deg:+.3f} deg)")
+        self.log(
+            f"board restarted: motor zero moved by {shift:+.3f} deg "
+            f"(now {self.motor_zero_deg:+.3f} deg)"
+        )
 
     # ------------------------------------------------------------------ helpers
     @property
@@ -474,8 +484,7 @@ def hand_rig_plan() -> Any:
     return Plan(
         (
             StepSpec(StepId.SIX_FACE, FACES, 5.0, True),
-            StepSpec(StepId.AXIS_SCALE, tuple(angle_pose(a) for a in (0, 90, 180, 270)), 5.0,
-                     True),
+            StepSpec(StepId.AXIS_SCALE, tuple(angle_pose(a) for a in (0, 90, 180, 270)), 5.0, True),
             StepSpec(StepId.GYRO_TURN, tuple(turn_pose(a) for a in (1, 0, 2)), 15.0, False),
         ),
         rig_axis=1,

@@ -117,6 +117,7 @@ def test_resume_on_connect_then_write_a_file_from_the_inspect_dialog(
     wizard.next()
     pilot = Autopilot(wizard, application(), log=lambda _s: None)
     pilot.run_step(PageId.NOISE)
+    first_noise = wizard.ctx.noise_summary
     pilot.run_step(PageId.FACES)
     saved = wizard.ctx.session_dir() / "session" / "session.json"
     assert saved.is_file()
@@ -138,10 +139,17 @@ def test_resume_on_connect_then_write_a_file_from_the_inspect_dialog(
     ctx = w2.ctx
     assert asked == ["Resume the calibration?"] and ctx.resumed
     assert sorted(ctx.steps.poses("six_face")) == sorted(["x+", "x-", "y+", "y-", "z+", "z-"])
-    w2.next()  # noise: not part of the saved session, measured again
-    assert w2.currentPage().page_id == PageId.NOISE
-    w2.ctx.autopilot = True
-    Autopilot(w2, application(), log=lambda _s: None).run_step(PageId.NOISE)
+    # The noise check was kept with the session: shown again from its samples, not run.
+    assert ctx.noise_summary == first_noise
+    w2.next()
+    noise = w2.currentPage()
+    assert noise.page_id == PageId.NOISE and noise.isComplete()
+    assert noise.task is None, "the saved noise check is shown without recording again"
+    assert noise.report.summary() == first_noise  # the same figures from the same samples
+    assert noise.from_saved_utc == ctx.session.noise_check.measured_utc
+    assert "From the saved session" in noise.message.text()
+    assert noise.figures.rowCount() >= 8 and noise.plot is not None
+    w2.next()
     faces = w2.currentPage()
     assert faces.page_id == PageId.FACES
     qtbot.waitUntil(lambda: faces.passed, timeout=10_000)  # the six faces came back done

@@ -105,3 +105,70 @@ def test_truncated_manifest_and_damaged_capture(tmp_path):
     npz.unlink()
     with pytest.raises(CorruptFileError, match="missing"):
         Session.load(tmp_path / "t")
+
+
+def _rest_records(n: int = 4000, seed: int = 3) -> np.ndarray:
+    """Ring records of a board at rest (the link's dtype), as the noise check records."""
+    from device.ring_buffer import RING_DTYPE
+
+    rng = np.random.default_rng(seed)
+    r = np.zeros(n, dtype=RING_DTYPE)
+    r["t_s"] = np.arange(n) / 4000.0
+    r["acc"] = np.round(rng.normal([0, 0, 4096], 20, (n, 3))).astype(r["acc"].dtype)
+    r["gyr"] = np.round(rng.normal(0, 8, (n, 3))).astype(r["gyr"].dtype)
+    return r
+
+
+def test_the_noise_check_is_kept_with_the_session(tmp_path):
+    s = Session.create(tmp_path / "n")
+    records = _rest_records()
+    summary = {"acc_std_mg": [4.9, 4.8, 5.1], "warnings": ["Strong disturbance at 230 Hz"]}
+    kept = s.set_noise_check(records, summary)
+    assert (tmp_path / "n" / "noise_check.npz").is_file() and kept.sha256
+    doc = json.loads((tmp_path / "n" / MANIFEST).read_text())
+    assert doc["noise_check"]["samples"] == 4000 and doc["noise_check"]["summary"] == summary
+    again = Session.load(tmp_path / "n")
+    assert again.noise_check_problem is None
+    np.testing.assert_array_equal(again.noise_check.records, records)
+    assert again.noise_check.records.dtype == records.dtype
+    assert again.noise_check.summary == summary
+    assert again.noise_check.measured_utc == kept.measured_utc
+    # Saving again, or to another folder, keeps it; a later check replaces it.
+    again.save(tmp_path / "copy")
+    np.testing.assert_array_equal(Session.load(tmp_path / "copy").noise_check.records, records)
+    again.set_noise_check(records[:100], {"acc_std_mg": [1.0, 1.0, 1.0]})  # now in "copy"
+    assert Session.load(tmp_path / "copy").noise_check.records.shape == (100,)
+    assert Session.load(tmp_path / "n").noise_check.records.shape == (4000,)
+
+
+def test_a_session_without_a_noise_check_and_a_damaged_one(tmp_path, saved):
+    path, _, _ = saved
+    doc = json.loads((path / MANIFEST).read_text())
+    assert doc["noise_check"] is None
+    old = {k: v for k, v in doc.items() if k != "noise_check"}  # written before it existed
+    folder = tmp_path / "old"
+    for r in Session.load(path).records:
+        (folder / r.file).parent.mkdir(parents=True, exist_ok=True)
+        (folder / r.file).write_bytes((path / r.file).read_bytes())
+    (folder / MANIFEST).write_text(json.dumps(old))
+    loaded = Session.load(folder)
+    assert loaded.noise_check is None and loaded.noise_check_problem is None
+
+    s = Session.create(tmp_path / "d")
+    s.set_noise_check(_rest_records(), {"acc_std_mg": [5.0, 5.0, 5.0]})
+    npz = tmp_path / "d" / "noise_check.npz"
+    npz.write_bytes(npz.read_bytes()[:-10])
+    damaged = Session.load(tmp_path / "d")  # the calibration still loads
+    assert damaged.noise_check is None
+    assert "noise_check.npz does not match its checksum" in damaged.noise_check_problem
+    npz.unlink()
+    assert "missing" in Session.load(tmp_path / "d").noise_check_problem
+
+
+def test_a_noise_check_needs_structured_samples(tmp_path):
+    from calib.errors import CaptureError
+
+    s = Session.create(tmp_path / "b")
+    with pytest.raises(CaptureError, match="structured array"):
+        s.set_noise_check(np.zeros((10, 3)), {})
+    assert s.noise_check is None and not (tmp_path / "b" / "noise_check.npz").exists()

@@ -1,4 +1,9 @@
-"""Step 0, noise check: 10 s at rest; spectrum with named peaks, noise figures, warnings."""
+"""Step 0, noise check: 10 s at rest; spectrum with named peaks, noise figures, warnings.
+
+The samples are kept with the session (:meth:`calib.session.Session.set_noise_check`):
+a resumed session shows its noise check again, computed anew from the same samples,
+and Start runs it afresh.
+"""
 
 from __future__ import annotations
 
@@ -28,6 +33,34 @@ class NoisePage(StepPage):
         super().__init__(ctx)
         self.plot: Any = None
         self.report: Any = None
+        self.from_saved_utc: str | None = None
+        """When the noise check shown was measured, if it came from the saved session."""
+        self._session: tuple[Any, ...] | None = None  # whose result is shown
+
+    def enter(self) -> None:
+        """Show the saved session's noise check when there is one and none is shown."""
+        session = self.ctx.session
+        if _session_key(session) != self._session and self.result is not None:
+            self.discard_result()  # another board or a fresh session: not its noise
+            self.from_saved_utc = None
+        self._session = _session_key(session)
+        problem = getattr(session, "noise_check_problem", None)
+        saved = getattr(session, "noise_check", None)
+        if self.result is None and problem:
+            self.message.show_message("warn", f"{problem}: press Start to run it again.")
+        if self.result is None and saved is not None:
+            self.safely(self._show_saved, saved)
+
+    def _show_saved(self, saved: Any) -> None:
+        from app.wizard.noise import analyse
+
+        report = analyse(saved.records)
+        self.from_saved_utc = saved.measured_utc
+        self.result = report
+        self.progress.setValue(1000)
+        self.progress_label.setText("Kept from the saved session.")
+        self.redo_button.setEnabled(True)
+        self.set_passed(bool(self.show_result(report)))
 
     def make_task(self) -> Task:
         from app.wizard.live import record
@@ -43,10 +76,24 @@ class NoisePage(StepPage):
 
         return Task(work, "noise", self)
 
+    def discard_result(self) -> None:
+        super().discard_result()
+        self.report = None
+
+    def start(self) -> None:
+        if self.ctx.link is not None:
+            self.from_saved_utc = None  # a new measurement replaces the saved one
+        super().start()
+
     def show_result(self, report: Any) -> bool:
         self.report = report
         self.ctx.noise_summary = report.summary()
-        self.ctx.save_session()
+        self._session = _session_key(self.ctx.session)
+        if self.from_saved_utc is None and self.ctx.session is not None:
+            try:
+                self.ctx.session.set_noise_check(report.samples, self.ctx.noise_summary)
+            except Exception as exc:  # noqa: BLE001 - the figures stand without the copy
+                self.ctx.log(f"could not keep the noise check in the session: {exc}")
         rows: list[tuple[object, ...]] = []
         for i, a in enumerate("xyz"):
             rows.append(
@@ -87,12 +134,18 @@ class NoisePage(StepPage):
                 )
             )
         self.set_figures(rows)
+        saved = ""
+        if self.from_saved_utc is not None:
+            saved = (
+                f"From the saved session (measured {self.from_saved_utc}); press Start to "
+                "run it again. "
+            )
         if report.warnings:
             self.set_verdict(True, "Done, with a warning (you may go on).")
-            self.message.show_message("warn", " ".join(report.warnings))
+            self.message.show_message("warn", saved + " ".join(report.warnings))
         else:
             self.set_verdict(True, "Quiet: no strong disturbance.")
-            self.message.show_message("ok", "Noise check done. Press Next.")
+            self.message.show_message("ok", saved or "Noise check done. Press Next.")
         self._show_spectrum(report)
         return True
 
@@ -125,3 +178,11 @@ class NoisePage(StepPage):
             plot.refresh()
         except Exception as exc:  # noqa: BLE001 - a plot must not fail the step
             self.ctx.log(f"noise spectrum plot: {exc!r}")
+
+
+def _session_key(session: Any) -> tuple[Any, ...] | None:
+    """Which calibration a session is: its folder and creation time survive a re-plan
+    (a step skipped), a fresh session of the same board has a new creation time."""
+    if session is None:
+        return None
+    return (session.path, session.info.created_utc)
