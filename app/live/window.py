@@ -174,6 +174,11 @@ class LiveWindow(QtWidgets.QMainWindow):
         self.record_action.setToolTip("Record every sample to CSV with a JSON sidecar (Ctrl+R)")
         self.record_action.triggered.connect(self._toggle_recording)
         tb.addAction(self.record_action)
+        picture = QtGui.QAction("Save picture\u2026", self)
+        picture.setShortcut(QtGui.QKeySequence("Ctrl+P"))
+        picture.setToolTip("Save the plots and the spectrum as they are now to PNG (Ctrl+P)")
+        picture.triggered.connect(self._ask_picture_path)
+        tb.addAction(picture)
         tb.addSeparator()
         self.reconnect_action = QtGui.QAction("Reconnect", self)
         self.reconnect_action.setShortcut(QtGui.QKeySequence("Ctrl+Shift+R"))
@@ -351,6 +356,43 @@ class LiveWindow(QtWidgets.QMainWindow):
         )
         self.cal_label.setText(f"{head}<table cellspacing='0'>{cells}</table>")
         self.cal_label.setToolTip(s.file or "")
+
+    # -- pictures ----------------------------------------------------------------------------
+
+    def _ask_picture_path(self) -> None:
+        stamp = dt.datetime.now().strftime("%Y%m%d-%H%M%S")
+        path, _ = QtWidgets.QFileDialog.getSaveFileName(
+            self,
+            "Save picture",
+            str(self._record_dir / f"imu-live-{stamp}.png"),
+            "Pictures (*.png *.jpg)",
+        )
+        if path:
+            self.save_picture(path)
+
+    def save_picture(self, path: str | Path) -> bool:
+        """Save the plots and the side panel as shown now (PNG, or JPEG for ``.jpg``).
+
+        Returns False, with a message naming the file and the reason, when it cannot
+        be written; an existing file is only replaced by a complete picture.
+        """
+        path = Path(path)
+        fmt = {".png": "PNG", ".jpg": "JPG", ".jpeg": "JPG"}.get(path.suffix.lower())
+        if fmt is None:
+            self._say(f"Could not save the picture {path}: use a .png or .jpg name")
+            return False
+        if not path.parent.is_dir():
+            self._say(f"Could not save the picture {path}: folder {path.parent} does not exist")
+            return False
+        picture = self.centralWidget().grab()
+        tmp = path.with_name(path.name + ".part")
+        if not picture.save(str(tmp), fmt) or not tmp.is_file():
+            tmp.unlink(missing_ok=True)
+            self._say(f"Could not save the picture {path}: writing it failed")
+            return False
+        tmp.replace(path)
+        self._say(f"Saved the picture {path} ({picture.width()} x {picture.height()} px)")
+        return True
 
     # -- recording ---------------------------------------------------------------------------
 

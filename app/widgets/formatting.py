@@ -1,4 +1,4 @@
-"""Human-readable sizes and durations for status fields (GUI-free)."""
+"""Human-readable sizes, durations and readout values for status fields (GUI-free)."""
 
 from __future__ import annotations
 
@@ -17,3 +17,11 @@ def format_duration(seconds: float) -> str:
     h, rem = divmod(s, 3600)
     m, s = divmod(rem, 60)
     return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
+
+
+def format_value(v: float) -> str:
+    """A plotted value for a readout: four significant digits, whole counts as such
+    (``4096``, ``0.5123``, ``-12.35``, ``1.234e-05``)."""
+    if abs(v) >= 1000:
+        return f"{v:.0f}"
+    return f"{v:.4g}"

@@ -27,6 +27,11 @@ What keeps it fast (measured on the raster engine, see ``bench/bench_live.py``):
 Pausing freezes the picture (the source keeps taking data, so a recording or
 a filter downstream is unaffected); while paused the mouse zooms and pans in
 both axes and the frozen full-resolution data is re-decimated for the view.
+
+With the mouse over a plot, a cursor line crosses every panel at its time and
+each panel lists the value of its visible curves there (the point drawn nearest
+to the cursor: to the pixel column in a full window, every sample when zoomed
+in while paused). It costs nothing while the mouse is elsewhere.
 """
 
 from __future__ import annotations
@@ -44,6 +49,7 @@ from PySide6 import QtCore, QtGui, QtWidgets
 from app.widgets import theme
 from app.widgets._curves import MultiCurve, curve_bounds
 from app.widgets.decimate import StreamingPeakDecimator, peak_decimate, visible_slice
+from app.widgets.formatting import format_value
 from app.widgets.source import ChannelBlock, ChannelSource
 from app.widgets.theme import FOREGROUND, configure_pyqtgraph
 
@@ -153,6 +159,8 @@ class _Panel:
         self.legend: pg.LegendItem | None = None
         self.auto_y = spec.y_range is None
         self.y_shown: tuple[float, float] | None = None
+        self.cursor_line: pg.InfiniteLine | None = None
+        self.readout: pg.TextItem | None = None
 
 
 class ScrollingPlotWidget(pg.GraphicsLayoutWidget):
@@ -172,7 +180,8 @@ class ScrollingPlotWidget(pg.GraphicsLayoutWidget):
 
     The x axis is device time relative to the newest sample shown (s). Click a
     legend entry to hide or show its curve. Double-click a panel to return to
-    autoscale after zooming.
+    autoscale after zooming. Hover a panel to read the curves' values at a time
+    (:meth:`set_cursor` does the same from code).
     """
 
     sigPausedChanged = QtCore.Signal(bool)  # noqa: N815 - pyqtgraph naming (STYLE.md)
@@ -218,6 +227,8 @@ class ScrollingPlotWidget(pg.GraphicsLayoutWidget):
         self._visible = [True] * len(self._panels)
         self._relayout()
         self.scene().sigMouseClicked.connect(self._on_click)
+        self._cursor_x: float | None = None
+        self.scene().sigMouseMoved.connect(self._on_mouse_moved)
         self._timer = QtCore.QTimer(self)
         self._timer.setObjectName("redraw_timer")
         self._timer.setTimerType(QtCore.Qt.TimerType.PreciseTimer)
@@ -382,6 +393,107 @@ class ScrollingPlotWidget(pg.GraphicsLayoutWidget):
         self.curve(key).setVisible(visible)
         self._request_rerender()
 
+    @property
+    def cursor_x(self) -> float | None:
+        """Time of the cursor line, s relative to the newest sample (None: no cursor)."""
+        return self._cursor_x
+
+    def set_cursor(self, x: float | None) -> None:
+        """Put the cursor line at ``x`` (s, the x axis's time) in every visible panel and
+        list the visible curves' values there; None removes it."""
+        if x is None or not math.isfinite(x):
+            self._cursor_x = None
+            for p in self._panels:
+                for item in (p.cursor_line, p.readout):
+                    if item is not None:
+                        item.setVisible(False)
+            return
+        self._cursor_x = float(x)
+        for p, shown in zip(self._panels, self._visible, strict=True):
+            if p.cursor_line is None:
+                p.cursor_line = pg.InfiniteLine(
+                    angle=90, movable=False, pen=pg.mkPen(theme.MUTED_COLOR, width=1)
+                )
+                p.cursor_line.setZValue(900)
+                p.plot.addItem(p.cursor_line, ignoreBounds=True)
+            p.cursor_line.setPos(self._cursor_x)
+            p.cursor_line.setVisible(shown)
+        self._update_readouts()
+
+    def readout_text(self, index: int) -> str:
+        """The plain text of panel ``index``'s readout ("" without a cursor)."""
+        p = self._panels[index]
+        if self._cursor_x is None or p.readout is None or not p.readout.isVisible():
+            return ""
+        return p.readout.textItem.toPlainText()
+
+    def cursor_values(self, index: int) -> dict[str, float]:
+        """Panel ``index``'s visible curves at the cursor: channel key -> value (in the
+        panel's unit) of the point drawn nearest to the cursor; empty without a cursor."""
+        out: dict[str, float] = {}
+        x0 = self._cursor_x
+        if x0 is None:
+            return out
+        p = self._panels[index]
+        for spec, handle in zip(p.spec.curves, p.curves, strict=True):
+            if not handle.isVisible():
+                continue
+            x, y = handle.getData()
+            if x.size == 0 or x0 < x[0] or x0 > x[-1]:
+                continue
+            j = int(np.searchsorted(x, x0))
+            if j >= x.size or (j > 0 and x0 - x[j - 1] <= x[j] - x0):
+                j -= 1
+            v = float(y[j])
+            if math.isfinite(v):
+                out[spec.key] = v
+        return out
+
+    def _update_readouts(self) -> None:
+        x0 = self._cursor_x
+        if x0 is None:
+            return
+        first = self._first_visible()
+        for i, (p, shown) in enumerate(zip(self._panels, self._visible, strict=True)):
+            values = self.cursor_values(i) if shown else {}
+            if p.readout is None:
+                p.readout = pg.TextItem(
+                    "", color=FOREGROUND, fill=pg.mkBrush(255, 255, 255, 220), anchor=(0, 0)
+                )
+                p.readout.setZValue(1000)
+                p.readout.setParentItem(p.plot.getViewBox())
+                p.readout.setFlag(p.readout.GraphicsItemFlag.ItemIgnoresTransformations, True)
+                p.readout.setPos(4, 2)
+            if not shown:
+                p.readout.setVisible(False)
+                continue
+            parts = [f"t {x0:+.3f} s"] if p is first else []  # the time once, on top
+            for c in p.spec.curves:
+                if c.key in values:
+                    parts.append(
+                        f'<span style="color:{c.color}">■</span> {c.label} '
+                        f"{format_value(values[c.key])} {p.spec.unit}"
+                    )
+            if not parts:  # a lower panel with no curve at this time
+                p.readout.setVisible(False)
+                continue
+            p.readout.setHtml(f'<span style="font-size:8pt">{" &nbsp; ".join(parts)}</span>')
+            p.readout.setVisible(True)
+
+    def _on_mouse_moved(self, pos: QtCore.QPointF) -> None:
+        for p, shown in zip(self._panels, self._visible, strict=True):
+            vb = p.plot.getViewBox()
+            if shown and vb.sceneBoundingRect().contains(pos):
+                self.set_cursor(float(vb.mapSceneToView(pos).x()))
+                return
+        if self._cursor_x is not None:
+            self.set_cursor(None)
+
+    def leaveEvent(self, ev: QtCore.QEvent) -> None:
+        """The mouse left the plots: no cursor."""
+        super().leaveEvent(ev)
+        self.set_cursor(None)
+
     def set_window_s(self, seconds: float) -> None:
         """Show the newest ``seconds`` (the source must hold that much to fill it)."""
         seconds = float(seconds)
@@ -523,6 +635,8 @@ class ScrollingPlotWidget(pg.GraphicsLayoutWidget):
                 block.t_s, block.values, block.first_index, window_samples, width
             )
         self._draw(td - t_end, vd, block.keys)
+        if self._cursor_x is not None:
+            self._update_readouts()
 
     def _draw(self, x: np.ndarray, vd: np.ndarray, keys: tuple[str, ...]) -> None:
         if x.shape[0] == 0:
@@ -604,6 +718,8 @@ class ScrollingPlotWidget(pg.GraphicsLayoutWidget):
 
     def _request_rerender(self) -> None:
         """Redraw the frozen picture for the current view (coalesced to one per event loop)."""
+        if self._cursor_x is not None:
+            self._update_readouts()  # a curve hidden or shown: its value goes with it
         if not self._paused or self._frozen is None or self._rerender_queued:
             return
         self._rerender_queued = True

@@ -39,6 +39,9 @@ BACKGROUND = "#ffffff"
 FOREGROUND = "#3a4550"
 """Plot background and axis/text colour."""
 
+MUTED_COLOR = "#8a96a3"
+"""Lines that point at something without being data (the hover cursor)."""
+
 WARNING_COLOR = "#a15c00"
 ERROR_COLOR = "#b42318"
 OK_COLOR = "#1b7f3b"

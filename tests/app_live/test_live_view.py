@@ -288,3 +288,22 @@ def test_reconnect_says_so_when_the_board_does_not_come_back(qtbot, window):
     qtbot.waitUntil(lambda: "Could not reconnect" in messages[-1], timeout=TIMEOUT_MS)
     assert "did not come back" in messages[-1]
     assert win.reconnect_action.isEnabled() and win.reconnect_action.text() == "Reconnect"
+
+
+def test_save_picture_writes_the_view_and_refuses_bad_names(qtbot, window, tmp_path):
+    from PySide6 import QtGui
+
+    win = window()
+    wait_samples(qtbot, win, 4000)
+    path = tmp_path / "view.png"
+    assert win.save_picture(path)
+    image = QtGui.QImage(str(path))
+    size = win.centralWidget().size()
+    assert (image.width(), image.height()) == (size.width(), size.height())
+    said = []
+    win.sigMessage.connect(said.append)
+    assert not win.save_picture(tmp_path / "view.bmpx")
+    assert ".png or .jpg" in said[-1]
+    assert not win.save_picture(tmp_path / "nowhere" / "view.png")
+    assert "does not exist" in said[-1] and "nowhere" in said[-1]
+    assert not list(tmp_path.glob("*.part"))

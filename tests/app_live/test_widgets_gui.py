@@ -148,3 +148,57 @@ def test_status_bar_shows_every_field(qtbot, tmp_path):
     assert "\u26a0" in f["temp"].text() and f["temp"].toolTip() == "far from the calibration"
     assert "REC" in f["recording"].text() and "1:15" in f["recording"].text()
     assert "2.5 MB" in f["recording"].text() and "123,456 rows" in f["recording"].text()
+
+
+def test_hover_cursor_reads_the_curves_values(qtbot, source):
+    from PySide6 import QtCore, QtTest
+
+    w = make_plot(qtbot, source, window_s=10.0)
+    w.redraw()
+    t_end = float(source.latest(10.0, ["ref_deg"]).t_s[-1])
+    # At t = 7.5 s the 0.5 Hz reference is at its trough, -20 deg (flat: the pixel
+    # column's point is the sample's value to 0.01 deg).
+    x = 7.5 - t_end
+    w.set_cursor(x)
+    values = w.cursor_values(0)
+    assert values["ref_deg"] == pytest.approx(-20.0, abs=0.01)
+    assert values["angle_acc_deg"] == pytest.approx(-20.0, abs=0.6)  # ripple and noise
+    text = w.readout_text(0)
+    import re
+
+    assert text.startswith(f"t {x:+.3f} s")
+    shown = re.search(r"reference (\S+) deg", text)
+    assert shown and float(shown.group(1)) == pytest.approx(values["ref_deg"], abs=0.005)
+    assert w.plot_item(0).items[-1].isVisible()  # the cursor line
+    # A hidden curve leaves the readout.
+    w.set_curve_visible("angle_acc_deg", False)
+    assert "angle_acc_deg" not in w.cursor_values(0) and "acc " not in w.readout_text(0)
+    w.set_curve_visible("angle_acc_deg", True)
+    # Outside the data, no value; None removes the cursor.
+    w.set_cursor(-20.0)
+    assert w.cursor_values(0) == {}
+    w.set_cursor(None)
+    assert w.readout_text(0) == "" and w.cursor_x is None
+    # The mouse over the plot puts the cursor where it points.
+    vb = w.plot_item(0).getViewBox()
+    scene_pt = vb.mapViewToScene(QtCore.QPointF(-4.0, 0.0))
+    view_pt = w.mapFromScene(scene_pt)
+    QtTest.QTest.mouseMove(w.viewport(), view_pt)
+    qtbot.waitUntil(lambda: w.cursor_x is not None, timeout=2000)
+    assert w.cursor_x == pytest.approx(-4.0, abs=10.0 / vb.width() * 2)
+
+
+def test_paused_zoom_reads_every_sample(qtbot, source):
+    w = make_plot(qtbot, source, window_s=10.0)
+    w.redraw()
+    t_end = float(source.latest(10.0, ["ref_deg"]).t_s[-1])
+    x = 8.0 - t_end  # the reference crosses zero, 63 deg/s: a pixel column is ~0.8 deg
+    w.set_cursor(x)
+    coarse = abs(w.cursor_values(0)["ref_deg"])
+    w.set_paused(True)
+    w.plot_item(0).setXRange(x - 0.01, x + 0.01, padding=0.0)
+    qtbot.waitUntil(lambda: w.curve_data("ref_deg")[0].size < 200, timeout=5000)
+    w.set_cursor(x)
+    fine = abs(w.cursor_values(0)["ref_deg"])
+    assert fine < 0.01, "the nearest sample is 1/8000 s away at most"
+    assert fine <= coarse
