@@ -232,8 +232,10 @@ class SpectrumWidget(pg.PlotWidget):
             s_lo, s_hi = self._y_shown
             if lo >= s_lo and hi <= s_hi and (hi - lo) >= 0.6 * (s_hi - s_lo):
                 return
-        self._y_shown = (lo - 0.25, hi + 0.5)
-        self.getPlotItem().setYRange(lo - 0.25, hi + 0.5, padding=0.0)
+        # A quarter decade beyond the data at both ends: lo and hi are whole or half
+        # decades, so no decade's label falls on the plot's edge (where it is cut off).
+        self._y_shown = (lo - 0.25, hi + 0.25)
+        self.getPlotItem().setYRange(lo - 0.25, hi + 0.25, padding=0.0)
 
     def _on_manual_range(self, *args: object) -> None:
         self._auto_y = False
