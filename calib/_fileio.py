@@ -70,6 +70,10 @@ def read_json(path: str | Path) -> Any:
         return json.loads(text)
     except json.JSONDecodeError as exc:
         body = text.rstrip()
+        start = body.lstrip()
+        if not start.startswith(("{", "[")):  # not cut short: not JSON at all (a CSV, say)
+            first = start.splitlines()[0][:40]
+            raise CorruptFileError(f"not a JSON file (it begins {first!r})", path=p) from None
         # our files are JSON objects: one cut short does not end with its closing brace
         if exc.pos >= len(body) or not body.endswith(("}", "]")):
             raise TruncatedFileError(

@@ -52,8 +52,12 @@ def run(args: argparse.Namespace) -> int:
     except ProcessingError as exc:
         print(f"imu-wizard process: {args.recording}: {exc}", file=sys.stderr)
         return 2
-    except OSError as exc:
-        print(f"imu-wizard process: {exc}", file=sys.stderr)
+    except FileNotFoundError as exc:
+        print(f"imu-wizard process: {exc.filename}: no such file", file=sys.stderr)
+        return 1
+    except OSError as exc:  # permissions, a full disk: the OS's reason with the file
+        where = exc.filename or args.recording
+        print(f"imu-wizard process: {where}: {exc.strerror or exc}", file=sys.stderr)
         return 1
     for note in result.notes:
         print(f"note: {note}")

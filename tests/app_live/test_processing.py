@@ -140,3 +140,11 @@ def test_process_command_with_a_bad_calibration_file(tmp_path, records, capsys):
     bad.write_text(json.dumps({"format": "something else"}))
     code = main(["process", str(rec), "--calibration", str(bad), "--out", str(tmp_path / "o.csv")])
     assert code == 2 and "bad.json" in capsys.readouterr().err
+
+
+def test_process_command_names_a_missing_recording(tmp_path, capsys):
+    missing = tmp_path / "nowhere.csv"
+    assert main(["process", str(missing), "--out", str(tmp_path / "o.csv")]) == 1
+    err = capsys.readouterr().err
+    assert f"{missing}: no such file" in err
+    assert not (tmp_path / "o.csv").exists()

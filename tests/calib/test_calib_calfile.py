@@ -106,6 +106,9 @@ def test_truncated_and_corrupt_files(tmp_path, cal):
     p.write_bytes(b"\xff\xfe{}")
     with pytest.raises(CorruptFileError, match="UTF-8"):
         load_calibration(p)
+    p.write_text("t_s,acc_x,acc_y\n0.0,0.1,0.2\n")  # a recording given for a calibration
+    with pytest.raises(CorruptFileError, match="not a JSON file .*t_s,acc_x"):
+        load_calibration(p)
 
 
 def test_save_is_atomic_and_replaces(tmp_path, cal):
